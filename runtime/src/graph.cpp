@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <sstream>
 
 namespace nsp {
@@ -88,12 +90,71 @@ Graph::Graph(std::initializer_list<std::string> rooms) {
   for (const auto& r : rooms) add_room(r);
 }
 
+std::size_t Graph::find_slot(std::string_view name, std::size_t hash) const {
+  const std::size_t mask = slots_.size() - 1;
+  const auto tag = static_cast<std::uint32_t>(hash >> 32);
+  for (std::size_t i = hash & mask;; i = (i + 1) & mask) {
+    const Slot& s = slots_[i];
+    if (s.vertex_plus_one == 0) return i;
+    if (s.tag == tag && names_[s.vertex_plus_one - 1] == name) return i;
+  }
+}
+
+std::optional<Graph::Vertex> Graph::find_vertex(std::string_view name) const {
+  if (slots_.empty()) return std::nullopt;
+  const Slot& s = slots_[find_slot(name, std::hash<std::string_view>{}(name))];
+  if (s.vertex_plus_one == 0) return std::nullopt;
+  return static_cast<Vertex>(s.vertex_plus_one - 1);
+}
+
+// A table of `size` slots (a power of two) holding every name. Only the allocation can throw,
+// and then the old table is intact.
+void Graph::rebuild_index(std::size_t size) {
+  std::vector<Slot> fresh(size);
+  slots_.swap(fresh);
+  for (std::size_t v = 0; v < names_.size(); ++v) {
+    const std::size_t hash = std::hash<std::string_view>{}(names_[v]);
+    Slot& s = slots_[find_slot(names_[v], hash)];
+    s.tag = static_cast<std::uint32_t>(hash >> 32);
+    s.vertex_plus_one = static_cast<std::uint32_t>(v + 1);
+  }
+}
+
+Graph& Graph::reserve(std::size_t rooms, std::size_t doors) {
+  // A hint, never an error: capped (4M rooms, 16M doors), and memory it cannot get is simply
+  // not reserved (the house then grows step by step as without it).
+  rooms = std::min(rooms, std::size_t{1} << 22);
+  doors = std::min(doors, std::size_t{1} << 24);
+  try {
+    names_.reserve(rooms);
+    g_.m_vertices.reserve(rooms);
+    g_.m_edges.reserve(doors);
+    std::size_t want = 16;
+    while (want < rooms * 2) want *= 2;
+    if (want > slots_.size()) rebuild_index(want);
+  } catch (const std::bad_alloc&) {
+  } catch (const std::length_error&) {
+  }
+  return *this;
+}
+
 Graph& Graph::add_room(const std::string& name) {
   if (name.empty()) throw invalid_door("a room name must not be empty");
-  if (index_.count(name)) return *this;
+  if (names_.size() >= std::numeric_limits<std::uint32_t>::max() - 1)
+    throw invalid_door("a graph holds at most " +
+                       std::to_string(std::numeric_limits<std::uint32_t>::max() - 1) + " rooms");
+  // Load factor <= 1/2.
+  if ((names_.size() + 1) * 2 > slots_.size()) rebuild_index(slots_.empty() ? 16 : slots_.size() * 2);
+  const std::size_t hash = std::hash<std::string_view>{}(name);
+  Slot& s = slots_[find_slot(name, hash)];
+  if (s.vertex_plus_one != 0) return *this;  // declared before
   const Vertex v = boost::add_vertex(name, g_);
+  // Rooms have a few doors: start each room's door list with room for 4, instead of growing it
+  // 1 -> 2 -> 4 (three allocations and two copies per room in a large house).
+  g_.m_vertices[v].m_out_edges.reserve(4);
   names_.push_back(name);
-  index_.emplace(name, v);
+  s.tag = static_cast<std::uint32_t>(hash >> 32);
+  s.vertex_plus_one = static_cast<std::uint32_t>(v + 1);
   return *this;
 }
 
@@ -121,14 +182,12 @@ Graph& Graph::add_door(const std::string& a, const std::string& b, double weight
   return *this;
 }
 
-bool Graph::has_room(std::string_view name) const {
-  return index_.count(std::string(name)) != 0;
-}
+bool Graph::has_room(std::string_view name) const { return find_vertex(name).has_value(); }
 
 bool Graph::has_door(std::string_view a, std::string_view b) const {
-  auto ia = index_.find(std::string(a)), ib = index_.find(std::string(b));
-  if (ia == index_.end() || ib == index_.end()) return false;
-  return boost::edge(ia->second, ib->second, g_).second;
+  const auto va = find_vertex(a), vb = find_vertex(b);
+  if (!va || !vb) return false;
+  return boost::edge(*va, *vb, g_).second;
 }
 
 double Graph::weight(std::string_view a, std::string_view b) const {
@@ -167,9 +226,8 @@ bool Graph::unweighted() const {
 }
 
 Graph::Vertex Graph::vertex(std::string_view name) const {
-  auto it = index_.find(std::string(name));
-  if (it == index_.end()) throw unknown_room(std::string(name), closest_rooms(name), names_);
-  return it->second;
+  if (auto v = find_vertex(name)) return *v;
+  throw unknown_room(std::string(name), closest_rooms(name), names_);
 }
 
 std::vector<std::string> Graph::closest_rooms(std::string_view name, std::size_t limit) const {

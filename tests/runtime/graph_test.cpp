@@ -87,3 +87,50 @@ TEST_CASE("an empty room name is refused") {
   nsp::Graph g;
   CHECK_THROWS_AS(g.add_room(""), nsp::error);
 }
+
+// The name index is our own open-addressing table: check it against std::map on a large house,
+// with and without reserve(), names that share long prefixes, copies and moves.
+TEST_CASE("the room index finds every room of a large house, with and without reserve()") {
+  for (bool reserve : {false, true}) {
+    CAPTURE(reserve);
+    nsp::Graph g;
+    constexpr int kRooms = 20000;
+    if (reserve) g.reserve(kRooms, 2 * kRooms);
+    std::map<std::string, std::size_t> expected;
+    for (int i = 0; i < kRooms; ++i) {
+      const std::string name = (i % 3 ? "Room" : "A much longer room name shared by many #") +
+                               std::to_string(i * 7919 % 100003);
+      const bool fresh = expected.emplace(name, expected.size()).second;
+      g.add_room(name);
+      if (!fresh) CHECK(g.room_count() == expected.size());
+      g.add_room(name);  // declaring it again does nothing
+    }
+    REQUIRE(g.room_count() == expected.size());
+    for (const auto& [name, order] : expected) {
+      REQUIRE(g.has_room(name));
+      CHECK(g.vertex(name) == order);
+      CHECK(g.name(g.vertex(name)) == name);
+      CHECK_FALSE(g.has_room(name + "x"));
+    }
+    CHECK_FALSE(g.has_room(""));
+    CHECK_THROWS_AS(g.vertex("Room100004"), nsp::unknown_room);
+    for (int i = 0; i + 1 < kRooms; i += 2) g.add_door(g.rooms()[0], g.rooms()[i + 1], 1.0 + i % 5);
+    nsp::Graph copy = g;
+    nsp::Graph moved = std::move(copy);
+    for (const auto& [name, order] : expected) REQUIRE(moved.vertex(name) == order);
+    CHECK(moved.door_count() == g.door_count());
+  }
+}
+
+TEST_CASE("reserve() is only a hint: before, after and beyond the rooms there are") {
+  nsp::Graph g;
+  g.add_rooms({"A", "B"});
+  g.reserve(1);  // fewer than there are
+  g.reserve(1000, 10);
+  g.add_room("C").add_door("A", "C", 2.0);
+  CHECK(g.rooms() == std::vector<std::string>{"A", "B", "C"});
+  CHECK(g.vertex("B") == 1);
+  CHECK(g.weight("C", "A") == 2.0);
+  g.reserve(std::size_t{1} << 62, std::size_t{1} << 62);  // absurd hint: capped, not an abort
+  CHECK(g.has_door("A", "C"));
+}

@@ -1,11 +1,12 @@
 // nsp::Graph: an undirected house of named rooms joined by weighted doors, on Boost.Graph.
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
+#include <unordered_map>  // not needed here any more; kept: plans may rely on it
 #include <vector>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -24,10 +25,12 @@ struct Door {
 class Graph {
  public:
   // The Boost.Graph type underneath, for plans that want BGL algorithms directly.
-  // Vertex property: room name; edge property: weight.
+  // Vertex property: room name; edge property: weight. Doors are never removed, so the edge
+  // list is a vector (one growing block) rather than BGL's default list (a node per door).
   using Bgl = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS,
                                     boost::property<boost::vertex_name_t, std::string>,
-                                    boost::property<boost::edge_weight_t, double>>;
+                                    boost::property<boost::edge_weight_t, double>,
+                                    boost::no_property, boost::vecS>;
   using Vertex = Bgl::vertex_descriptor;
   using Edge = Bgl::edge_descriptor;
 
@@ -42,6 +45,9 @@ class Graph {
   Graph& operator=(Graph&&) noexcept;
   Graph(std::initializer_list<std::string> rooms);
 
+  // Makes room for `rooms` rooms and `doors` doors in all, so that building a large house does
+  // not grow (and copy) its tables step by step. Only a hint: adding more is fine.
+  Graph& reserve(std::size_t rooms, std::size_t doors = 0);
   // Declares a room; declaring an existing room again does nothing.
   Graph& add_room(const std::string& name);
   Graph& add_rooms(const std::vector<std::string>& names);
@@ -75,9 +81,21 @@ class Graph {
   std::vector<std::string> closest_rooms(std::string_view name, std::size_t limit = 3) const;
 
  private:
+  // Name -> vertex: open addressing with linear probing over a power-of-two table, looked up
+  // by string_view (no std::string is built per lookup). A slot holds the vertex number + 1
+  // (0: empty) and 32 bits of the name's hash, so most mismatches never touch the name.
+  struct Slot {
+    std::uint32_t tag = 0;
+    std::uint32_t vertex_plus_one = 0;
+  };
+  // The slot holding `name`, or the empty slot where it would be inserted.
+  std::size_t find_slot(std::string_view name, std::size_t hash) const;
+  std::optional<Vertex> find_vertex(std::string_view name) const;
+  void rebuild_index(std::size_t size);
+
   Bgl g_;
   std::vector<std::string> names_;
-  std::unordered_map<std::string, Vertex> index_;
+  std::vector<Slot> slots_;
 };
 
 }  // namespace nsp
