@@ -3,6 +3,7 @@
 add_library(nsp_sandbox STATIC
   classify.cpp
   executor.cpp
+  huge_heap.cpp
   plan_object.cpp
   result_protocol.cpp
   seccomp_policy.cpp

@@ -11,6 +11,10 @@ sys.path.append("/usr/lib/python3/dist-packages")
 import os
 import time
 
+# The worker's only environment entry asked glibc for huge-page heaps (read by ld.so at start,
+# see src/sandbox/huge_heap.hpp); the plan sees an empty environment.
+os.environ.pop("GLIBC_TUNABLES", None)
+
 T0 = time.perf_counter()
 RESULT_FD, PROGRAM_FD, FILTER_FD = 3, 4, 5
 STAGE = "setup"

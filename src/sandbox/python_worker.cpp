@@ -18,7 +18,9 @@
 #include <memory>
 #include <string>
 
+#include "huge_heap.hpp"
 #include "python_worker.hpp"
+#include "seccomp_policy.hpp"
 
 namespace nsp::sandbox {
 namespace {
@@ -101,20 +103,10 @@ bool export_python_filter(pid_t self, int fd, std::string& error) {
   auto allow_if = [&](int nr, scmp_arg_cmp cmp) {
     if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, nr, 1, cmp);
   };
-  // Memory (the interpreter's allocator), never executable: no new code after the imports.
-  allow_if(SCMP_SYS(mmap), SCMP_A2(SCMP_CMP_MASKED_EQ, PROT_EXEC, 0));
-  allow_if(SCMP_SYS(mprotect), SCMP_A2(SCMP_CMP_MASKED_EQ, PROT_EXEC, 0));
-  for (int nr : {SCMP_SYS(munmap), SCMP_SYS(mremap), SCMP_SYS(brk), SCMP_SYS(madvise)}) allow(nr);
-  // Output: stdout, stderr (captured, capped) and the result pipe; input: /dev/null.
-  for (int out : {1, 2, kWorkerResultFd}) {
-    allow_if(SCMP_SYS(write), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(out)));
-    allow_if(SCMP_SYS(writev), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(out)));
-  }
-  allow_if(SCMP_SYS(read), SCMP_A0(SCMP_CMP_EQ, 0));
-  for (int nr : {SCMP_SYS(clock_gettime), SCMP_SYS(clock_getres), SCMP_SYS(gettimeofday),
-                 SCMP_SYS(time), SCMP_SYS(nanosleep), SCMP_SYS(clock_nanosleep), SCMP_SYS(futex),
-                 SCMP_SYS(sched_yield), SCMP_SYS(getrandom), SCMP_SYS(getrusage),
-                 SCMP_SYS(getpid), SCMP_SYS(gettid), SCMP_SYS(getppid), SCMP_SYS(getuid),
+  // Memory never executable (no new code after the imports), output to 1, 2 and the result
+  // pipe, clocks...: the rules C++ plans run under too.
+  rc = add_shared_plan_rules(ctx, kWorkerResultFd);
+  for (int nr : {SCMP_SYS(getpid), SCMP_SYS(gettid), SCMP_SYS(getppid), SCMP_SYS(getuid),
                  SCMP_SYS(geteuid), SCMP_SYS(getgid), SCMP_SYS(getegid), SCMP_SYS(rt_sigprocmask),
                  SCMP_SYS(rt_sigreturn), SCMP_SYS(sigaltstack), SCMP_SYS(restart_syscall),
                  SCMP_SYS(exit), SCMP_SYS(exit_group)})
@@ -195,7 +187,8 @@ void run_python_worker(const WorkerConfig& c) {
   char arg0[] = "python3", isolated[] = "-I", nosite[] = "-S", nobytecode[] = "-B", dash_c[] = "-c";
   char* argv[] = {arg0, isolated, nosite, nobytecode, dash_c, const_cast<char*>(kPythonBootstrap),
                   nullptr};
-  char* envp[] = {nullptr};
+  // One entry: glibc's huge-page heap tunable (the bootstrap removes it before the plan runs).
+  char* envp[] = {const_cast<char*>(kHugePageMallocTunable), nullptr};
   execve(kPythonInterpreter, argv, envp);
   setup_failed((std::string("execve ") + kPythonInterpreter + ": " + std::strerror(errno)).c_str());
 }

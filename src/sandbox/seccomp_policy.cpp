@@ -18,6 +18,34 @@ struct FilterDeleter {
 
 }  // namespace
 
+int add_shared_plan_rules(void* filter, int result_fd) {
+  auto* ctx = static_cast<scmp_filter_ctx>(filter);
+  int rc = 0;
+  auto allow = [&](int nr) {
+    if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, nr, 0);
+  };
+  auto allow_if = [&](int nr, scmp_arg_cmp cmp) {
+    if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, nr, 1, cmp);
+  };
+  // Memory. No new executable memory once the plan is linked (or imported): prot must not
+  // have PROT_EXEC.
+  allow_if(SCMP_SYS(mmap), SCMP_A2(SCMP_CMP_MASKED_EQ, PROT_EXEC, 0));
+  allow_if(SCMP_SYS(mprotect), SCMP_A2(SCMP_CMP_MASKED_EQ, PROT_EXEC, 0));
+  for (int nr : {SCMP_SYS(munmap), SCMP_SYS(mremap), SCMP_SYS(brk), SCMP_SYS(madvise)}) allow(nr);
+  // Output: only the result pipe and the captured stdout/stderr; input: only /dev/null on 0.
+  for (int fd : {1, 2, result_fd}) {
+    allow_if(SCMP_SYS(write), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(fd)));
+    allow_if(SCMP_SYS(writev), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(fd)));
+  }
+  allow_if(SCMP_SYS(read), SCMP_A0(SCMP_CMP_EQ, 0));
+  // Time, sleeping (the wall clock limit ends it), synchronisation, randomness.
+  for (int nr : {SCMP_SYS(clock_gettime), SCMP_SYS(clock_getres), SCMP_SYS(gettimeofday),
+                 SCMP_SYS(time), SCMP_SYS(nanosleep), SCMP_SYS(clock_nanosleep), SCMP_SYS(futex),
+                 SCMP_SYS(sched_yield), SCMP_SYS(getrandom), SCMP_SYS(getrusage)})
+    allow(nr);
+  return rc;
+}
+
 bool install_plan_filter(pid_t self, int result_fd, std::string& error) {
   std::unique_ptr<void, FilterDeleter> holder(seccomp_init(SCMP_ACT_TRAP));
   auto* ctx = static_cast<scmp_filter_ctx>(holder.get());
@@ -29,23 +57,9 @@ bool install_plan_filter(pid_t self, int result_fd, std::string& error) {
   auto allow_if = [&](int nr, scmp_arg_cmp cmp) {
     if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, nr, 1, cmp);
   };
-  // Memory. No new executable memory once the plan is linked: prot must not have PROT_EXEC.
-  allow_if(SCMP_SYS(mmap), SCMP_A2(SCMP_CMP_MASKED_EQ, PROT_EXEC, 0));
-  allow_if(SCMP_SYS(mprotect), SCMP_A2(SCMP_CMP_MASKED_EQ, PROT_EXEC, 0));
+  rc = add_shared_plan_rules(ctx, result_fd);
   allow_if(SCMP_SYS(pkey_mprotect), SCMP_A2(SCMP_CMP_MASKED_EQ, PROT_EXEC, 0));
-  for (int nr : {SCMP_SYS(munmap), SCMP_SYS(mremap), SCMP_SYS(brk), SCMP_SYS(madvise)}) allow(nr);
-  // Output: only the result pipe and the captured stdout/stderr; input: only /dev/null on 0.
-  for (int fd : {1, 2, result_fd}) {
-    allow_if(SCMP_SYS(write), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(fd)));
-    allow_if(SCMP_SYS(writev), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(fd)));
-  }
-  allow_if(SCMP_SYS(read), SCMP_A0(SCMP_CMP_EQ, 0));
-  // Time, sleeping (the wall clock limit ends it), synchronisation, randomness.
-  for (int nr : {SCMP_SYS(clock_gettime), SCMP_SYS(clock_getres), SCMP_SYS(gettimeofday),
-                 SCMP_SYS(time), SCMP_SYS(nanosleep), SCMP_SYS(clock_nanosleep), SCMP_SYS(futex),
-                 SCMP_SYS(sched_yield), SCMP_SYS(getrandom), SCMP_SYS(getrusage),
-                 SCMP_SYS(sched_getaffinity)})
-    allow(nr);
+  allow(SCMP_SYS(sched_getaffinity));
   // Identity and signals to itself only (raise, abort, the fault handlers' re-raise).
   for (int nr : {SCMP_SYS(getpid), SCMP_SYS(gettid), SCMP_SYS(getppid), SCMP_SYS(rt_sigprocmask),
                  SCMP_SYS(rt_sigreturn), SCMP_SYS(sigaltstack), SCMP_SYS(restart_syscall),

@@ -11,6 +11,11 @@ namespace nsp::sandbox {
 // stdout/stderr (1, 2) are the only fds it may write to; fd 0 the only one it may read.
 bool install_plan_filter(pid_t self, int result_fd, std::string& error);
 
+// The rules the C++ and the Python plan filters share: memory without PROT_EXEC, writes to 1,
+// 2 and result_fd only, reads from 0 only, clocks, sleeping, futex, randomness, rusage.
+// `filter` is a scmp_filter_ctx. Returns libseccomp's first error (0: every rule added).
+int add_shared_plan_rules(void* filter, int result_fd);
+
 // Syscall name for a number on the native arch ("" when unknown). Parent side only.
 std::string syscall_name(int number, unsigned arch);
 

@@ -24,6 +24,7 @@
 
 #include "plan_object.hpp"
 #include "result_protocol.hpp"
+#include "huge_heap.hpp"
 #include "seccomp_policy.hpp"
 
 namespace nsp::sandbox {
@@ -328,7 +329,10 @@ void run_worker(const WorkerConfig& c) {
   //    seccomp, where fstat is not allowed.
   setvbuf(stdout, nullptr, _IOFBF, BUFSIZ);
   std::fputs("", stdout);
-  // 9. Limits, then credentials, then no_new_privs + seccomp (last: it forbids the others).
+  // 9. Huge pages for the plan's heap (a quarter of its memory limit, at most 512 MiB;
+  //    nothing is touched), then limits, then credentials, then no_new_privs + seccomp (last:
+  //    it forbids the others).
+  prepare_huge_page_heap(c.request.memory_bytes / 4);
   apply_rlimits(c.request);
   if (c.layers & kLayerUidDrop) drop_uid();
   prctl(PR_SET_DUMPABLE, 0);  // no ptrace or /proc/<pid>/mem from other workers (same uid)

@@ -2,7 +2,7 @@
 # concurrency, the result parser and the outcome messages. Its main() starts the zygote first.
 nsp_add_test(sandbox_test
   SOURCES main.cpp plan_build.cpp result_protocol_test.cpp classify_test.cpp corpus_test.cpp
-          stress_test.cpp orc_plans_test.cpp
+          stress_test.cpp orc_plans_test.cpp huge_heap_test.cpp
   LIBS nsp_sandbox nsp_core
   LABELS sandbox)
 target_include_directories(sandbox_test PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
