@@ -6,6 +6,7 @@ add_library(nsp_jit STATIC
   compiler.cpp
   diagnostics.cpp
   header_access.cpp
+  memory_files.cpp
   pch_cache.cpp
   native_target.cpp
   plan_loader.cpp

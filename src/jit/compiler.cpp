@@ -35,6 +35,7 @@
 
 #include "diagnostics.hpp"
 #include "header_access.hpp"
+#include "memory_files.hpp"
 #include "pch_cache.hpp"
 #include "plan_loader.hpp"
 
@@ -278,16 +279,11 @@ struct Compiler::Impl {
   }
   llvm::IntrusiveRefCntPtr<llvm::vfs::FileSystem> file_system(
       const std::shared_ptr<const jit::PchBlob>& pch_bytes) const {
-    auto memory = llvm::makeIntrusiveRefCnt<llvm::vfs::InMemoryFileSystem>();
-    memory->addFile(kPreludePath, 0,
-                    llvm::MemoryBuffer::getMemBuffer(llvm::StringRef(kPrelude.data(), kPrelude.size()),
-                                                     kPreludePath, false));
-    if (pch_bytes)
-      memory->addFile(kPchPath, 0,
-                      llvm::MemoryBuffer::getMemBuffer(pch_bytes->payload, kPchPath, false));
-    auto overlay = llvm::makeIntrusiveRefCnt<llvm::vfs::OverlayFileSystem>(header_fs);
-    overlay->pushOverlay(memory);
-    return overlay;
+    std::vector<std::pair<std::string, llvm::MemoryBufferRef>> files = {
+        {kPreludePath, llvm::MemoryBufferRef(llvm::StringRef(kPrelude.data(), kPrelude.size()),
+                                             kPreludePath)}};
+    if (pch_bytes) files.emplace_back(kPchPath, llvm::MemoryBufferRef(pch_bytes->payload, kPchPath));
+    return jit::make_memory_files_file_system(header_fs, std::move(files));
   }
 };
 
