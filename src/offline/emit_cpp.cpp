@@ -1,5 +1,6 @@
 // Problem -> the C++ plan an LLM should write: the three entry points of contracts.md, the
-// house built with add_rooms/add_door, the task with the Task builders, and nsp::solve.
+// house built from constant tables of rooms and doors (add_room/add_door in two loops: a call
+// per door made the compile grow with the house), the task with the Task builders, nsp::solve.
 #include <sstream>
 #include <string>
 
@@ -68,18 +69,26 @@ std::string emit_cpp(const Problem& p) {
     << "// The house: " << p.rooms.size() << " rooms, " << p.doors.size() << " doors"
     << (p.weighted ? "" : " (no distances given: every door weighs 1)") << ".\n"
     << "nsp::Graph create_graph() {\n"
-    << "  nsp::Graph graph;\n"
-    << "  graph.add_rooms({";
+    << "  // The house as data and one loop per table: a call per door would compile slower.\n"
+    << "  static constexpr const char* kRooms[] = {";
   for (std::size_t i = 0; i < p.rooms.size(); ++i) {
-    if (i) o << (i % 6 == 0 ? ",\n                   " : ", ");
+    if (i) o << (i % 6 == 0 ? ",\n                                           " : ", ");
     o << cpp_literal(p.rooms[i]);
   }
-  o << "});\n";
-  for (const auto& d : p.doors) {
-    o << "  graph.add_door(" << cpp_literal(d.a) << ", " << cpp_literal(d.b);
-    if (p.weighted) o << ", " << cpp_number(d.weight);
-    o << ");\n";
+  o << "};\n";
+  if (!p.doors.empty()) {  // (an empty array would not compile)
+    o << "  struct DoorRow {\n    const char* a;\n    const char* b;\n    double weight = 1;\n  };\n"
+      << "  static constexpr DoorRow kDoors[] = {\n";
+    for (const auto& d : p.doors) {
+      o << "      {" << cpp_literal(d.a) << ", " << cpp_literal(d.b);
+      if (p.weighted) o << ", " << cpp_number(d.weight);
+      o << "},\n";
+    }
+    o << "  };\n";
   }
+  o << "  nsp::Graph graph;\n"
+    << "  for (const char* room : kRooms) graph.add_room(room);\n";
+  if (!p.doors.empty()) o << "  for (const DoorRow& d : kDoors) graph.add_door(d.a, d.b, d.weight);\n";
   o << "  return graph;\n}\n\n";
 
   const Task& t = p.task;

@@ -91,8 +91,9 @@ TEST_CASE("EmitCpp.ReadableIdiomaticPlan") {
   const std::string code = emit_cpp(p);
   CHECK(code.find("#include \"nsp/runtime.hpp\"") != std::string::npos);
   CHECK(code.find("nsp::Graph create_graph() {") != std::string::npos);
-  CHECK(code.find("graph.add_rooms({\"Hall\", \"Kitchen\", \"Study\"});") != std::string::npos);
-  CHECK(code.find("graph.add_door(\"Hall\", \"Study\", 4.5);") != std::string::npos);
+  CHECK(code.find("kRooms[] = {\"Hall\", \"Kitchen\", \"Study\"};") != std::string::npos);
+  CHECK(code.find("{\"Hall\", \"Study\", 4.5},") != std::string::npos);
+  CHECK(code.find("graph.add_door(d.a, d.b, d.weight);") != std::string::npos);
   CHECK(code.find("nsp::Task task = nsp::Task::shortest_path(\"Kitchen\", \"Study\");") != std::string::npos);
   CHECK(code.find("task.avoid_room(\"Hall\");") != std::string::npos);
   CHECK(code.find("task.avoid_move(\"Study\", \"Kitchen\");") != std::string::npos);
