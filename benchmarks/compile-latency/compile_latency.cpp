@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 #include <unistd.h>
@@ -77,6 +79,10 @@ Stats stats(std::vector<double> v) {
   return {at(0.5), at(0.1), at(0.9), v.front()};
 }
 void print(const char* what, const std::vector<double>& v) {
+  if (v.empty()) {  // e.g. --cold-runs 0: say so instead of indexing an empty sample
+    std::printf("  %-44s skipped (0 runs requested)\n", what);
+    return;
+  }
   Stats s = stats(v);
   std::printf("  %-44s median %8.1f ms   p10 %8.1f   p90 %8.1f   min %8.1f   (n=%zu)\n", what,
               s.median, s.p10, s.p90, s.min, v.size());
@@ -94,9 +100,13 @@ double thread_cpu_ms() {
   std::exit(1);
 }
 
-std::unique_ptr<nsp::Compiler> make_compiler(const std::filesystem::path& cache, bool pch,
+// include: another copy of the runtime headers (--include, to measure a header change before
+// making it); empty: the build's own runtime headers.
+std::unique_ptr<nsp::Compiler> make_compiler(const std::filesystem::path& include,
+                                             const std::filesystem::path& cache, bool pch,
                                              nsp::OptLevel opt = nsp::OptLevel::O0) {
   nsp::CompileOptions o;
+  o.runtime_include_dir = include;
   o.cache_dir = cache;
   o.use_pch = pch;
   o.opt = opt;
@@ -114,25 +124,39 @@ nsp::CompiledPlan compile(const nsp::Compiler& c, const std::string& plan) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int runs = 20, pch_runs = 3, cold_runs = 20;
+  int runs = 20, pch_runs = 3, cold_runs = 20, o1_runs = -1;  // o1_runs -1: as many as --runs
+  std::string plan_file;
+  std::filesystem::path include;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
+    if (a == "--o1-runs" && i + 1 < argc) o1_runs = std::atoi(argv[++i]);
+    else if (a == "--plan" && i + 1 < argc) plan_file = argv[++i];
+    else if (a == "--include" && i + 1 < argc) include = argv[++i];
+    else
     if (a == "--runs" && i + 1 < argc) runs = std::atoi(argv[++i]);
     else if (a == "--pch-runs" && i + 1 < argc) pch_runs = std::atoi(argv[++i]);
     else if (a == "--cold-runs" && i + 1 < argc) cold_runs = std::atoi(argv[++i]);
-    else die("usage: compile_latency [--runs N] [--cold-runs N] [--pch-runs N]");
+    else
+      die("usage: compile_latency [--runs N] [--cold-runs N] [--pch-runs N] [--o1-runs N] [--plan FILE.cpp] "
+          "[--include RUNTIME_INCLUDE_DIR]");
   }
-  const std::string plan = plan_25_rooms();
+  if (pch_runs < 1) die("--pch-runs must be >= 1 (the warm runs use the first PCH built)");
+  std::string plan = plan_25_rooms();
+  if (!plan_file.empty()) {
+    std::ifstream in(plan_file);
+    if (!in) die("cannot read " + plan_file);
+    plan.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   const auto root = std::filesystem::path(NSP_BINARY_DIR) / "compile-latency-cache" /
                     std::to_string(::getpid());
   std::filesystem::remove_all(root);
-  std::printf("compile latency, 25-room plan (%zu bytes), -O0 -gline-tables-only, %d runs each\n", plan.size(),
-              runs);
+  std::printf("compile latency, %s (%zu bytes), -O0 -gline-tables-only, %d runs each\n",
+              plan_file.empty() ? "25-room plan" : plan_file.c_str(), plan.size(), runs);
 
   // PCH build: a fresh cache directory each time.
   std::vector<double> pch_build, pch_build_cpu;
   for (int i = 0; i < pch_runs; ++i) {
-    auto c = make_compiler(root / ("pch-" + std::to_string(i)), true);
+    auto c = make_compiler(include, root / ("pch-" + std::to_string(i)), true);
     const double c0 = thread_cpu_ms();
     auto t0 = Clock::now();
     if (auto r = c->warm_up(); !r) die(r.error().message);
@@ -143,7 +167,7 @@ int main(int argc, char** argv) {
 
   std::vector<double> cold, warm, warm_new, link, run, warm_link, warm_o1, warm_cpu, link_cpu,
       cold_cpu;
-  auto cold_compiler = make_compiler(cache, false);
+  auto cold_compiler = make_compiler(include, cache, false);
   for (int i = 0; i < cold_runs; ++i) {
     const double c0 = thread_cpu_ms();
     cold.push_back(compile(*cold_compiler, plan).compile_ms);
@@ -153,13 +177,13 @@ int main(int argc, char** argv) {
   // A new Compiler per attempt reads the PCH from the disk cache (what a CLI process pays).
   for (int i = 0; i < runs; ++i) {
     auto t0 = Clock::now();
-    auto c = make_compiler(cache, true);
+    auto c = make_compiler(include, cache, true);
     auto r = compile(*c, plan);
     if (!r.used_pch || r.built_pch) die("expected a cached PCH");
     warm_new.push_back(ms_since(t0));
   }
 
-  auto warm_compiler = make_compiler(cache, true);
+  auto warm_compiler = make_compiler(include, cache, true);
   compile(*warm_compiler, plan);  // loads the PCH into memory
   for (int i = 0; i < runs; ++i) {
     double c0 = thread_cpu_ms();
@@ -169,6 +193,11 @@ int main(int argc, char** argv) {
     c0 = thread_cpu_ms();
     auto t0 = Clock::now();
     auto loaded = nsp::jit::load_plan(compiled.object);
+    if (!loaded && !include.empty()) {
+      // Headers from --include may declare what the built runtime does not define yet.
+      if (i == 0) std::printf("  (link and run skipped: %s)\n", loaded.error().message.c_str());
+      continue;
+    }
     if (!loaded) die(loaded.error().message);
     link.push_back(ms_since(t0));
     link_cpu.push_back(thread_cpu_ms() - c0);
@@ -180,9 +209,11 @@ int main(int argc, char** argv) {
     run.push_back(ms_since(t0));
     if (!sink.got_path) die("plan produced no path: " + sink.error);
   }
-  auto o1 = make_compiler(root / "o1", true, nsp::OptLevel::O1);
-  if (auto r = o1->warm_up(); !r) die(r.error().message);
-  for (int i = 0; i < runs; ++i) warm_o1.push_back(compile(*o1, plan).compile_ms);
+  if (o1_runs < 0) o1_runs = runs;
+  auto o1 = make_compiler(include, root / "o1", true, nsp::OptLevel::O1);
+  if (o1_runs > 0)
+    if (auto r = o1->warm_up(); !r) die(r.error().message);
+  for (int i = 0; i < o1_runs; ++i) warm_o1.push_back(compile(*o1, plan).compile_ms);
 
   print("PCH build (once per cache key)", pch_build);
   print("cold compile (no PCH)", cold);
@@ -197,9 +228,13 @@ int main(int argc, char** argv) {
   print("cold compile CPU", cold_cpu);
   print("warm compile CPU", warm_cpu);
   print("link CPU", link_cpu);
-  const bool ok = stats(warm_link).median <= 150 && stats(pch_build).median <= 5000;
-  std::printf("targets: warm compile + link <= 150 ms median, PCH build <= 5 s: %s\n",
-              ok ? "met" : "NOT met");
+  if (warm_link.empty()) {
+    std::printf("targets: not judged (no plan was linked)\n");
+  } else {
+    const bool ok = stats(warm_link).median <= 150 && stats(pch_build).median <= 5000;
+    std::printf("targets: warm compile + link <= 150 ms median, PCH build <= 5 s: %s\n",
+                ok ? "met" : "NOT met");
+  }
   std::filesystem::remove_all(root);
   return 0;
 }
