@@ -13,10 +13,11 @@ namespace nsp::sandbox {
 
 std::size_t prepare_huge_page_heap(std::size_t bytes) {
   constexpr std::size_t kHuge = std::size_t{2} << 20;
-  constexpr std::size_t kChunk = std::size_t{8} << 20;  // below the mmap threshold set below
-  constexpr int kMaxChunks = 64;
+  constexpr std::size_t kChunk = std::size_t{30} << 20;  // below the mmap threshold set below (32 MiB, its maximum)
+  constexpr int kMaxChunks = 17;
+  constexpr std::size_t kSmallFirst = std::size_t{8} << 20;
   bytes = std::min(bytes, kChunk * kMaxChunks) & ~(kHuge - 1);
-  if (bytes < 2 * kHuge) return 0;
+  if (bytes < kSmallFirst + 2 * kHuge) return 0;
   // Keep the grown top of the heap when the blocks are freed (free() would trim it back), and
   // serve blocks up to 32 MiB from the heap rather than from mmaps of their own.
   mallopt(M_TRIM_THRESHOLD, static_cast<int>(std::min<std::size_t>(bytes * 2, INT_MAX)));
@@ -33,7 +34,10 @@ std::size_t prepare_huge_page_heap(std::size_t bytes) {
   }
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
   for (int i = 0; i < n; ++i) std::free(blocks[i]);
-  const std::uintptr_t from = (start + kHuge - 1) & ~(kHuge - 1);
+  // The first kSmallFirst bytes keep 4 KiB pages: a huge page is zeroed whole on first touch
+  // (~2 MiB), which made every small plan ~4 ms slower (sandbox_overhead: trivial plan 8 ->
+  // 13 ms); plans that need more than that get huge pages for the rest.
+  const std::uintptr_t from = (start + kSmallFirst + kHuge - 1) & ~(kHuge - 1);
   const std::uintptr_t to = end & ~(kHuge - 1);
   if (to <= from) return 0;
   if (madvise(reinterpret_cast<void*>(from), to - from, MADV_HUGEPAGE) != 0) return 0;

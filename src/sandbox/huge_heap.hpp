@@ -4,8 +4,9 @@
 
 namespace nsp::sandbox {
 
-// Grows the worker's malloc heap once by about `bytes` (whole 2 MiB pages) and advises
-// transparent huge pages for that range (MADV_HUGEPAGE; this host's THP mode is "madvise").
+// Grows the worker's malloc heap once by about `bytes` and advises transparent huge pages
+// (MADV_HUGEPAGE; this host's THP mode is "madvise") for all of it but the first 8 MiB, which
+// keep small pages so that small plans do not pay for zeroing whole 2 MiB pages.
 // Why: a plan that builds a large house touches tens of MiB of fresh heap, and with 4 KiB pages
 // each first touch is a page fault (~5 us in this VM). Nothing is touched here: RSS grows only
 // as the plan allocates, and the range is the plan's own heap (it counts against RLIMIT_DATA

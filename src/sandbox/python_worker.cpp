@@ -96,26 +96,21 @@ bool export_python_filter(pid_t self, int fd, std::string& error) {
   FilterHolder holder(seccomp_init(SCMP_ACT_KILL_PROCESS));
   auto* ctx = static_cast<scmp_filter_ctx>(holder.get());
   if (!ctx) return error = "seccomp_init failed", false;
-  int rc = 0;
-  auto allow = [&](int nr) {
-    if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, nr, 0);
-  };
-  auto allow_if = [&](int nr, scmp_arg_cmp cmp) {
-    if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, nr, 1, cmp);
-  };
+  AllowList rules(ctx);
   // Memory never executable (no new code after the imports), output to 1, 2 and the result
   // pipe, clocks...: the rules C++ plans run under too.
-  rc = add_shared_plan_rules(ctx, kWorkerResultFd);
+  rules.shared_plan_rules(kWorkerResultFd);
   for (int nr : {SCMP_SYS(getpid), SCMP_SYS(gettid), SCMP_SYS(getppid), SCMP_SYS(getuid),
                  SCMP_SYS(geteuid), SCMP_SYS(getgid), SCMP_SYS(getegid), SCMP_SYS(rt_sigprocmask),
                  SCMP_SYS(rt_sigreturn), SCMP_SYS(sigaltstack), SCMP_SYS(restart_syscall),
                  SCMP_SYS(exit), SCMP_SYS(exit_group)})
-    allow(nr);
-  allow_if(SCMP_SYS(kill), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(self)));
-  allow_if(SCMP_SYS(tgkill), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(self)));
-  allow_if(SCMP_SYS(prlimit64), SCMP_A2(SCMP_CMP_EQ, 0));
+    rules.allow(nr);
+  rules.allow_if(SCMP_SYS(kill), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(self)));
+  rules.allow_if(SCMP_SYS(tgkill), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(self)));
+  rules.allow_if(SCMP_SYS(prlimit64), SCMP_A2(SCMP_CMP_EQ, 0));
   // The bootstrap's check that the filter is active: prctl(PR_GET_SECCOMP) and nothing else.
-  allow_if(SCMP_SYS(prctl), SCMP_A0(SCMP_CMP_EQ, PR_GET_SECCOMP));
+  rules.allow_if(SCMP_SYS(prctl), SCMP_A0(SCMP_CMP_EQ, PR_GET_SECCOMP));
+  int rc = rules.error();
   if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ERRNO(ENOSYS), SCMP_SYS(clone3), 0);
   if (rc != 0) return error = "seccomp_rule_add failed: " + std::to_string(rc), false;
   if ((rc = seccomp_export_bpf(ctx, fd)) != 0)

@@ -18,15 +18,15 @@ struct FilterDeleter {
 
 }  // namespace
 
-int add_shared_plan_rules(void* filter, int result_fd) {
-  auto* ctx = static_cast<scmp_filter_ctx>(filter);
-  int rc = 0;
-  auto allow = [&](int nr) {
-    if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, nr, 0);
-  };
-  auto allow_if = [&](int nr, scmp_arg_cmp cmp) {
-    if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, nr, 1, cmp);
-  };
+void AllowList::allow(int nr) {
+  if (rc_ == 0) rc_ = seccomp_rule_add(ctx_, SCMP_ACT_ALLOW, nr, 0);
+}
+
+void AllowList::allow_if(int nr, scmp_arg_cmp cmp) {
+  if (rc_ == 0) rc_ = seccomp_rule_add(ctx_, SCMP_ACT_ALLOW, nr, 1, cmp);
+}
+
+void AllowList::shared_plan_rules(int result_fd) {
   // Memory. No new executable memory once the plan is linked (or imported): prot must not
   // have PROT_EXEC.
   allow_if(SCMP_SYS(mmap), SCMP_A2(SCMP_CMP_MASKED_EQ, PROT_EXEC, 0));
@@ -43,38 +43,32 @@ int add_shared_plan_rules(void* filter, int result_fd) {
                  SCMP_SYS(time), SCMP_SYS(nanosleep), SCMP_SYS(clock_nanosleep), SCMP_SYS(futex),
                  SCMP_SYS(sched_yield), SCMP_SYS(getrandom), SCMP_SYS(getrusage)})
     allow(nr);
-  return rc;
 }
 
 bool install_plan_filter(pid_t self, int result_fd, std::string& error) {
   std::unique_ptr<void, FilterDeleter> holder(seccomp_init(SCMP_ACT_TRAP));
   auto* ctx = static_cast<scmp_filter_ctx>(holder.get());
   if (!ctx) return error = "seccomp_init failed", false;
-  int rc = 0;
-  auto allow = [&](int nr) {
-    if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, nr, 0);
-  };
-  auto allow_if = [&](int nr, scmp_arg_cmp cmp) {
-    if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ALLOW, nr, 1, cmp);
-  };
-  rc = add_shared_plan_rules(ctx, result_fd);
-  allow_if(SCMP_SYS(pkey_mprotect), SCMP_A2(SCMP_CMP_MASKED_EQ, PROT_EXEC, 0));
-  allow(SCMP_SYS(sched_getaffinity));
+  AllowList rules(ctx);
+  rules.shared_plan_rules(result_fd);
+  rules.allow_if(SCMP_SYS(pkey_mprotect), SCMP_A2(SCMP_CMP_MASKED_EQ, PROT_EXEC, 0));
+  rules.allow(SCMP_SYS(sched_getaffinity));
   // Identity and signals to itself only (raise, abort, the fault handlers' re-raise).
   for (int nr : {SCMP_SYS(getpid), SCMP_SYS(gettid), SCMP_SYS(getppid), SCMP_SYS(rt_sigprocmask),
                  SCMP_SYS(rt_sigreturn), SCMP_SYS(sigaltstack), SCMP_SYS(restart_syscall),
                  SCMP_SYS(exit), SCMP_SYS(exit_group)})
-    allow(nr);
+    rules.allow(nr);
   // glibc's first pthread_create installs its internal SIGCANCEL (32) / SIGSETXID (33) handlers;
   // let it, so a threaded plan is reported at the real culprit, clone.
-  allow_if(SCMP_SYS(rt_sigaction), SCMP_A0(SCMP_CMP_EQ, 32));
-  allow_if(SCMP_SYS(rt_sigaction), SCMP_A0(SCMP_CMP_EQ, 33));
-  allow_if(SCMP_SYS(kill), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(self)));
-  allow_if(SCMP_SYS(tgkill), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(self)));
+  rules.allow_if(SCMP_SYS(rt_sigaction), SCMP_A0(SCMP_CMP_EQ, 32));
+  rules.allow_if(SCMP_SYS(rt_sigaction), SCMP_A0(SCMP_CMP_EQ, 33));
+  rules.allow_if(SCMP_SYS(kill), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(self)));
+  rules.allow_if(SCMP_SYS(tgkill), SCMP_A0(SCMP_CMP_EQ, static_cast<scmp_datum_t>(self)));
   // Reading its own limits is harmless; changing them is not (new_limit must be NULL).
-  allow_if(SCMP_SYS(prlimit64), SCMP_A2(SCMP_CMP_EQ, 0));
+  rules.allow_if(SCMP_SYS(prlimit64), SCMP_A2(SCMP_CMP_EQ, 0));
   // glibc tries clone3 first and falls back to clone when it is ENOSYS; clone itself traps,
   // so threads and processes are both reported as forbidden.
+  int rc = rules.error();
   if (rc == 0) rc = seccomp_rule_add(ctx, SCMP_ACT_ERRNO(ENOSYS), SCMP_SYS(clone3), 0);
   if (rc != 0) return error = "seccomp_rule_add failed: " + std::to_string(rc), false;
   if ((rc = seccomp_load(ctx)) != 0) return error = "seccomp_load failed: " + std::to_string(rc), false;

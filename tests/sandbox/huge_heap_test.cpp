@@ -52,13 +52,14 @@ TEST_CASE("huge heap: a large allocation after prepare_huge_page_heap lands on h
   const int status = in_child([] {
     const long rss_before = rollup_kb("Rss");
     const std::size_t advised = nsp::sandbox::prepare_huge_page_heap(std::size_t{64} << 20);
-    if (advised < (std::size_t{32} << 20)) return 1;  // 64 MiB asked: most of it advised
+    if (advised < (std::size_t{32} << 20)) return 1;  // 64 MiB asked: all but ~8 MiB advised
     // Nothing touched yet: RSS has not grown by the advised range.
     if (rollup_kb("Rss") - rss_before > 8 * 1024) return 2;
     const long huge_before = rollup_kb("AnonHugePages");
-    char* p = static_cast<char*>(std::malloc(std::size_t{24} << 20));  // from the heap, not mmap
+    // 30 MiB from the heap (not mmap): past the first 8 MiB of small pages, into the advised range.
+    char* p = static_cast<char*>(std::malloc(std::size_t{30} << 20));
     if (!p) return 3;
-    std::memset(p, 1, std::size_t{24} << 20);
+    std::memset(p, 1, std::size_t{30} << 20);
     const long huge_after = rollup_kb("AnonHugePages");
     std::free(p);
     return huge_after - huge_before >= 8 * 1024 ? 0 : 4;  // at least 4 huge pages
@@ -69,6 +70,7 @@ TEST_CASE("huge heap: a large allocation after prepare_huge_page_heap lands on h
 TEST_CASE("huge heap: too small a budget advises nothing and changes nothing") {
   const int status = in_child([] {
     if (nsp::sandbox::prepare_huge_page_heap(std::size_t{1} << 20) != 0) return 1;
+    if (nsp::sandbox::prepare_huge_page_heap(std::size_t{9} << 20) != 0) return 4;  // < 8 + 4 MiB
     if (nsp::sandbox::prepare_huge_page_heap(0) != 0) return 2;
     void* p = std::malloc(1000);
     std::free(p);
