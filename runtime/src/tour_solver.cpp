@@ -383,12 +383,20 @@ class LocalSearch {
     return total;
   }
 
-  // Nearest neighbour from every start vertex, rotated so the tour begins at 0.
+  // Nearest neighbour from every start vertex, rotated so the tour begins at 0. Each start
+  // costs O(n^2), all of them O(n^3): with a deadline, construction gets a fifth of the time
+  // left, so 2-opt and Or-opt still run (at 1000 rooms, trying every start used the whole
+  // budget and the tour came back as plain nearest neighbour).
   std::vector<std::size_t> construct() const {
+    std::optional<Clock::time_point> until;
+    if (deadline_) {
+      const auto now = Clock::now();
+      until = *deadline_ > now ? now + (*deadline_ - now) / 5 : now;
+    }
     std::vector<std::size_t> best;
     double best_cost = kInfinity;
     for (std::size_t first = 0; first < n_; ++first) {
-      if (first > 0 && deadline_passed(deadline_)) break;
+      if (first > 0 && deadline_passed(until)) break;
       std::vector<std::size_t> t{first};
       std::vector<char> used(n_, 0);
       used[first] = 1;

@@ -161,8 +161,11 @@ Path optimal_tour(const Graph& graph, const Task& task) {
 }
 
 Path heuristic_tour(const Graph& graph, const Task& task, std::chrono::milliseconds budget) {
-  const auto begin = detail::Clock::now();
+  // The budget is for improving the tour: it starts once the instance (the metric closure, a
+  // Dijkstra per room) is built. At 1000 rooms the closure alone took longer than half of a
+  // 200 ms budget, and no 2-opt step ever ran.
   const TourInstance t = prepare(graph, task);
+  const auto begin = detail::Clock::now();
   if (t.rooms.size() == 1) return single_room(task);
   // Half the budget to construct + improve locally, the rest to let branch-and-bound improve
   // on it (it may even finish and prove optimality). For exactly_once a sparse house may

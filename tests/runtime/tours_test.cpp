@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -288,4 +289,18 @@ TEST_CASE("beyond exact_room_limit tour() returns a valid tour within its time b
       CHECK(took < std::chrono::seconds{3});
     }
   }
+}
+
+// A budget must buy improvement over the constructed tour in large houses: trying nearest
+// neighbour from every start is O(n^3) and once took the whole budget at 1000 rooms, so 2-opt
+// never ran and the answer was plain nearest neighbour.
+TEST_CASE("heuristic tours: on 1000 rooms a 300 ms budget improves on the construction") {
+  std::mt19937 rng(11);
+  auto h = random_house(rng, 1000, 0.01, false);
+  const nsp::Task task = nsp::Task::tour("Room1", nsp::Visit::at_least_once);
+  const nsp::Path quick = nsp::heuristic_tour(h.graph, task, std::chrono::milliseconds(0));
+  const nsp::Path improved = nsp::heuristic_tour(h.graph, task, std::chrono::milliseconds(300));
+  CHECK(nsp::check_path(h.graph, task, quick).empty());
+  CHECK(nsp::check_path(h.graph, task, improved).empty());
+  CHECK(nsp::path_cost(h.graph, improved) < nsp::path_cost(h.graph, quick) * 0.97);
 }

@@ -43,7 +43,9 @@ struct TourOptions {
 // options.exact_room_limit rooms (counted without the avoided ones).
 Path optimal_tour(const Graph& graph, const Task& task);
 // Nearest-neighbour + 2-opt + Or-opt, then branch-and-bound improving it, until the budget
-// ends (returns the optimum early if the search completes). Always a valid tour: for a sparse
+// ends (returns the optimum early if the search completes). The budget counts from when the
+// metric closure (a Dijkstra per room) is built, and the construction gets at most a fifth of
+// the local-search half, so large houses are improved too. Always a valid tour: for a sparse
 // exactly_once house where no cycle is known at the deadline, the search continues until it
 // finds one or proves there is none (no_tour).
 Path heuristic_tour(const Graph& graph, const Task& task,
