@@ -30,6 +30,16 @@ double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
+std::string replace_all(std::string s, const std::string& from, const std::string& to);
+
+// A scale plan from its template: rooms, seed, and whether the task is a tour.
+std::string plan_text(const std::string& tmpl, int rooms, const std::string& seed, bool tour,
+                      bool python) {
+  const char* t = tour ? (python ? "True" : "true") : (python ? "False" : "false");
+  return replace_all(replace_all(replace_all(tmpl, "@ROOMS@", std::to_string(rooms)), "@SEED@", seed),
+                     "@TOUR@", t);
+}
+
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
   for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
     s.replace(at, from.size(), to);
@@ -70,6 +80,7 @@ int main(int argc, char** argv) {
   std::string out_dir = ".", here = NSP_CVI_DIR;
   int per_cell = 2;
   std::vector<int> sizes{100, 1000, 10000, 100000};
+  std::vector<int> tour_sizes{100, 1000};
   int scale_reps = 3;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -77,12 +88,14 @@ int main(int argc, char** argv) {
     if (a == "--out") out_dir = next();
     else if (a == "--per-cell") per_cell = std::stoi(next());
     else if (a == "--scale-reps") scale_reps = std::stoi(next());
-    else if (a == "--sizes") {
-      sizes.clear();
+    else if (a == "--sizes" || a == "--tour-sizes") {
+      auto& list = a == "--sizes" ? sizes : tour_sizes;
+      list.clear();
       std::stringstream ss(next());
-      for (std::string x; std::getline(ss, x, ',');) sizes.push_back(std::stoi(x));
+      for (std::string x; std::getline(ss, x, ',');) list.push_back(std::stoi(x));
     } else {
-      std::cerr << "usage: cvi_bench [--out DIR] [--per-cell N] [--sizes 100,1000,...] [--scale-reps R]\n";
+      std::cerr << "usage: cvi_bench [--out DIR] [--per-cell N] [--sizes 100,1000,...] "
+                   "[--tour-sizes 100,1000] [--scale-reps R]\n";
       return 2;
     }
   }
@@ -174,64 +187,76 @@ int main(int argc, char** argv) {
   const std::string py_template = read_file(here + "/scale_plan.py.in");
   // Warm both PCHs (the -O2 one is built on first use) so scale compiles are warm ones.
   {
-    const std::string warm = replace_all(replace_all(cpp_template, "@ROOMS@", "2"), "@SEED@", "1");
+    const std::string warm = plan_text(cpp_template, 2, "1", false, false);
     auto a = (*compiler)->compile(warm);
     auto b = (*compiler_o2)->compile(warm);
     results["o2_pch_warmup_ms"] = b ? b->compile_ms : -1;
     (void)a;
   }
-  json scale = json::array();
-  for (int n : sizes) {
-    for (int rep = 0; rep < scale_reps; ++rep) {
-      const std::string seed = std::to_string(1000 + rep);
-      const std::string cpp = replace_all(replace_all(cpp_template, "@ROOMS@", std::to_string(n)), "@SEED@", seed);
-      const std::string py = replace_all(replace_all(py_template, "@ROOMS@", std::to_string(n)), "@SEED@", seed);
-      json row{{"rooms", n}, {"rep", rep}};
-      auto run_cpp = [&](const Compiler& c, const char* tag) {
-        auto t0 = Clock::now();
-        auto compiled = c.compile(cpp);
-        if (!compiled) {
-          row[std::string(tag) + "_error"] = compiled.error().message;
-          return;
-        }
-        const RunOutcome r = (*executor)->run(*compiled, big_limits());
-        double build = 0, solve = 0, cost = 0;
-        row[std::string(tag) + "_compile_ms"] = compiled->compile_ms;
-        row[std::string(tag) + "_total_ms"] = ms_since(t0);
-        row[std::string(tag) + "_rss_kb"] = r.max_rss_kb;
-        row[std::string(tag) + "_ok"] = r.kind == OutcomeKind::ok;
-        if (r.kind != OutcomeKind::ok) row[std::string(tag) + "_error"] = r.message;
-        if (plan_times(r.captured_stdout, build, solve, cost)) {
-          row[std::string(tag) + "_build_ms"] = build;
-          row[std::string(tag) + "_solve_ms"] = solve;
-          row[std::string(tag) + "_cost"] = cost;
-        }
-      };
-      auto run_py = [&] {
-        auto t0 = Clock::now();
-        const RunOutcome r = (*executor)->run_python(py, big_limits());
-        double build = 0, solve = 0, cost = 0;
-        row["py_total_ms"] = ms_since(t0);
-        row["py_rss_kb"] = r.max_rss_kb;
-        row["py_ok"] = r.kind == OutcomeKind::ok;
-        if (r.kind != OutcomeKind::ok) row["py_error"] = r.message;
-        if (plan_times(r.captured_stdout, build, solve, cost)) {
-          row["py_build_ms"] = build;
-          row["py_solve_ms"] = solve;
-          row["py_cost"] = cost;
-        }
-      };
-      if (rep % 2 == 0) run_cpp(**compiler, "o0"), run_py(), run_cpp(**compiler_o2, "o2");
-      else run_py(), run_cpp(**compiler_o2, "o2"), run_cpp(**compiler, "o0");
-      scale.push_back(row);
-      std::cerr << "scale " << n << " rep " << rep << ": " << row.dump() << "\n";
+  // One repetition at one size: C++ at -O0 and -O2 (paths) or -O0 only (tours: the work is in
+  // the runtime's heuristic), and Python, in alternating order.
+  auto measure = [&](int n, int rep, bool tour) {
+    const std::string seed = std::to_string(1000 + rep);
+    const std::string cpp = plan_text(cpp_template, n, seed, tour, false);
+    const std::string py = plan_text(py_template, n, seed, tour, true);
+    json row{{"rooms", n}, {"rep", rep}};
+    auto run_cpp = [&](const Compiler& c, const char* tag) {
+      auto t0 = Clock::now();
+      auto compiled = c.compile(cpp);
+      if (!compiled) {
+        row[std::string(tag) + "_error"] = compiled.error().message;
+        return;
+      }
+      const RunOutcome r = (*executor)->run(*compiled, big_limits());
+      double build = 0, solve = 0, cost = 0;
+      row[std::string(tag) + "_compile_ms"] = compiled->compile_ms;
+      row[std::string(tag) + "_total_ms"] = ms_since(t0);
+      row[std::string(tag) + "_rss_kb"] = r.max_rss_kb;
+      row[std::string(tag) + "_ok"] = r.kind == OutcomeKind::ok;
+      if (r.kind != OutcomeKind::ok) row[std::string(tag) + "_error"] = r.message;
+      if (plan_times(r.captured_stdout, build, solve, cost)) {
+        row[std::string(tag) + "_build_ms"] = build;
+        row[std::string(tag) + "_solve_ms"] = solve;
+        row[std::string(tag) + "_cost"] = cost;
+      }
+    };
+    auto run_py = [&] {
+      auto t0 = Clock::now();
+      const RunOutcome r = (*executor)->run_python(py, big_limits());
+      double build = 0, solve = 0, cost = 0;
+      row["py_total_ms"] = ms_since(t0);
+      row["py_rss_kb"] = r.max_rss_kb;
+      row["py_ok"] = r.kind == OutcomeKind::ok;
+      if (r.kind != OutcomeKind::ok) row["py_error"] = r.message;
+      if (plan_times(r.captured_stdout, build, solve, cost)) {
+        row["py_build_ms"] = build;
+        row["py_solve_ms"] = solve;
+        row["py_cost"] = cost;
+      }
+    };
+    if (tour) {
+      if (rep % 2 == 0) run_cpp(**compiler, "o0"), run_py();
+      else run_py(), run_cpp(**compiler, "o0");
+    } else if (rep % 2 == 0) {
+      run_cpp(**compiler, "o0"), run_py(), run_cpp(**compiler_o2, "o2");
+    } else {
+      run_py(), run_cpp(**compiler_o2, "o2"), run_cpp(**compiler, "o0");
     }
-  }
+    std::cerr << (tour ? "tour " : "scale ") << n << " rep " << rep << ": " << row.dump() << "\n";
+    return row;
+  };
+  json scale = json::array();
+  for (int n : sizes)
+    for (int rep = 0; rep < scale_reps; ++rep) scale.push_back(measure(n, rep, false));
+  json tours = json::array();
+  for (int n : tour_sizes)
+    for (int rep = 0; rep < scale_reps; ++rep) tours.push_back(measure(n, rep, true));
+  results["tour_scale"] = tours;
   results["scale"] = scale;
   // Baselines: the same plans on a 1-room house, for memory above the process's own.
   {
-    const std::string cpp = replace_all(replace_all(cpp_template, "@ROOMS@", "2"), "@SEED@", "1");
-    const std::string py = replace_all(replace_all(py_template, "@ROOMS@", "2"), "@SEED@", "1");
+    const std::string cpp = plan_text(cpp_template, 2, "1", false, false);
+    const std::string py = plan_text(py_template, 2, "1", false, true);
     auto compiled = (*compiler)->compile(cpp);
     if (compiled) results["cpp_baseline_rss_kb"] = (*executor)->run(*compiled, big_limits()).max_rss_kb;
     results["py_baseline_rss_kb"] = (*executor)->run_python(py, big_limits()).max_rss_kb;

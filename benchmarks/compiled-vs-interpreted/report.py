@@ -184,6 +184,33 @@ def main():
         saved = tot[n][0] - tot[n][1]
         md.append("| %d | %s | %s | %s | %s | %s |" % (n, f(k0), f(k2), f(k2 - k0), f(saved), "yes" if saved > k2 - k0 else "no"))
     md.append("")
+
+    # (b') tours at scale
+    tr = r.get("tour_scale", [])
+    tsizes = sorted({t["rooms"] for t in tr})
+    if tsizes:
+        def tagg(n, key):
+            return med([t.get(key) for t in tr if t["rooms"] == n])
+
+        md += ["### Tours at scale (heuristic: exact is out of reach)", "",
+               "The same houses, task: a closed walk from R0 through every room (rooms may repeat; no constraints). "
+               "C++: `nsp::tour` (metric closure, nearest neighbour + 2-opt + Or-opt, then branch-and-bound improving it) "
+               "with an explicit 200 ms improvement budget — an anytime heuristic, so its time is that setting plus the "
+               "closure. Python: `nx.approximation.traveling_salesman_problem(..., method=greedy_tsp)` (all-pairs "
+               "Dijkstra, complete graph, greedy), run to completion. Both walks are real (hop by hop); cost = sum of "
+               "door weights. Medians of the repetitions. Larger sizes are left out: both need the all-pairs closure "
+               "(n² entries: 10⁸ at 10⁴ rooms, beyond the memory limits for NetworkX's dict-of-dicts).", "",
+               "| rooms | C++ build+solve ms | Python build+solve ms | Python / C++ time | C++ tour cost | Python tour cost | Python cost / C++ cost | C++ RSS MiB | Python RSS MiB | both ok |",
+               "|---:|---:|---:|---:|---:|---:|---:|---:|---:|:---:|"]
+        for n in tsizes:
+            c = tagg(n, "o0_build_ms") + tagg(n, "o0_solve_ms")
+            p = tagg(n, "py_build_ms") + tagg(n, "py_solve_ms")
+            ok = all(t.get("o0_ok") and t.get("py_ok") for t in tr if t["rooms"] == n)
+            md.append("| %d | %s | %s | %s× | %s | %s | %s | %s | %s | %s |" % (
+                n, f(c), f(p), f(p / c, 2), f(tagg(n, "o0_cost"), 1), f(tagg(n, "py_cost"), 1),
+                f(tagg(n, "py_cost") / tagg(n, "o0_cost"), 3), f(tagg(n, "o0_rss_kb") / 1024),
+                f(tagg(n, "py_rss_kb") / 1024), "yes" if ok else "NO"))
+        md.append("")
     open(dst, "w").write("\n".join(md) + "\n")
 
 
