@@ -19,6 +19,11 @@ def med(xs):
     return pct(xs, 50)
 
 
+def median_at(rows, n, key):
+    """Median of rows[*][key] over the rows of the house size n."""
+    return med([x.get(key) for x in rows if x["rooms"] == n])
+
+
 def fit_exponent(ns, ts):
     pts = [(math.log(n), math.log(t)) for n, t in zip(ns, ts) if t and t > 0]
     if len(pts) < 2:
@@ -138,7 +143,7 @@ def main():
     base_c, base_p = r.get("cpp_baseline_rss_kb", 0), r.get("py_baseline_rss_kb", 0)
 
     def agg(n, key):
-        return med([s.get(key) for s in sc if s["rooms"] == n])
+        return median_at(sc, n, key)
 
     md += ["## (b) Scale: the same plan logic on generated houses", "",
            "Grid-like floor (⌈√n⌉ wide, a door east and south) plus n/10 random doors between nearby rooms, weights "
@@ -190,7 +195,7 @@ def main():
     tsizes = sorted({t["rooms"] for t in tr})
     if tsizes:
         def tagg(n, key):
-            return med([t.get(key) for t in tr if t["rooms"] == n])
+            return median_at(tr, n, key)
 
         md += ["### Tours at scale (heuristic: exact is out of reach)", "",
                "The same houses, task: a closed walk from R0 through every room (rooms may repeat; no constraints). "
