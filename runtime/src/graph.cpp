@@ -148,11 +148,22 @@ Graph& Graph::add_room(const std::string& name) {
   const std::size_t hash = std::hash<std::string_view>{}(name);
   Slot& s = slots_[find_slot(name, hash)];
   if (s.vertex_plus_one != 0) return *this;  // declared before
-  const Vertex v = boost::add_vertex(name, g_);
-  // Rooms have a few doors: start each room's door list with room for 4, instead of growing it
-  // 1 -> 2 -> 4 (three allocations and two copies per room in a large house).
-  g_.m_vertices[v].m_out_edges.reserve(4);
+  // names_ and the BGL vertices stay the same length even when an allocation fails (a plan may
+  // catch std::bad_alloc and go on).
   names_.push_back(name);
+  try {
+    boost::add_vertex(name, g_);
+  } catch (...) {
+    names_.pop_back();
+    throw;
+  }
+  const Vertex v = names_.size() - 1;
+  // Rooms have a few doors: start each room's door list with room for 4, instead of growing it
+  // 1 -> 2 -> 4 (three allocations and two copies per room in a large house). Only a hint.
+  try {
+    g_.m_vertices[v].m_out_edges.reserve(4);
+  } catch (const std::bad_alloc&) {
+  }
   s.tag = static_cast<std::uint32_t>(hash >> 32);
   s.vertex_plus_one = static_cast<std::uint32_t>(v + 1);
   return *this;
