@@ -35,8 +35,9 @@ std::size_t prepare_huge_page_heap(std::size_t bytes) {
   const auto end = reinterpret_cast<std::uintptr_t>(sbrk(0));
   for (int i = 0; i < n; ++i) std::free(blocks[i]);
   // The first kSmallFirst bytes keep 4 KiB pages: a huge page is zeroed whole on first touch
-  // (~2 MiB), which made every small plan ~4 ms slower (sandbox_overhead: trivial plan 8 ->
-  // 13 ms); plans that need more than that get huge pages for the rest.
+  // (~2 MiB), which made small plans slower (a forked child touching 100 KiB: +1.5 ms with
+  // 8 MiB steps and no small-page head, +0.3 ms now); plans that need more than that get huge
+  // pages for the rest.
   const std::uintptr_t from = (start + kSmallFirst + kHuge - 1) & ~(kHuge - 1);
   const std::uintptr_t to = end & ~(kHuge - 1);
   if (to <= from) return 0;
